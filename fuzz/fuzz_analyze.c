@@ -125,10 +125,16 @@ static void check_result(const sm_result *r, double rotation_tolerance,
         check(sm_result_external_moment(r, (sm_level)l, &m) == SM_OK
               && isfinite(m));
     }
+    /* the posture bound (docs/model.md 8): each segment within the
+     * tolerance, each vertebra relative to the pelvis within 11.2 / 7.2
+     * of it */
+    double below = 0.0;
     for (int b = 0; b < SM_BODY_COUNT; b++) {
         double dev = NAN;
         check(sm_result_rotation_deviation(r, (sm_body)b, &dev) == SM_OK);
-        check(isfinite(dev) && fabs(dev) <= rotation_tolerance);
+        check(isfinite(dev) && fabs(dev - below) <= rotation_tolerance
+              && fabs(dev) <= rotation_tolerance * 11.2 / 7.2);
+        below = dev;
     }
     for (int l = 0; l < SM_LEVEL_COUNT; l++) {
         sm_disc_load d;

@@ -686,9 +686,14 @@ SM_API sm_status sm_solver_set_warm_start(sm_solver *solver,
  *  those muscles stay at their capacity and the passive spine carries the
  *  rest, which takes the vertebra slightly away from the prescription
  *  (sm_result_rotation_deviation() reports by how much). The analysis fails
- *  with SM_E_INFEASIBLE if a deviation exceeds @p max_rad (finite,
- *  0 … 11.2° = 0.19548 rad; default 7.2° = 0.12566 rad, docs/model.md §8).
- *  0 never releases: every shortfall is then SM_E_INFEASIBLE. */
+ *  with SM_E_INFEASIBLE (error code posture_bound) if the posture reached
+ *  passes the posture bound: a segment (the angle between a vertebra and
+ *  the body below it) more than @p max_rad from its prescribed angle, or
+ *  a vertebra more than @p max_rad × 11.2 / 7.2 from its prescribed
+ *  rotation relative to the pelvis (finite, 0 … 11.2° = 0.19548 rad;
+ *  default 7.2° = 0.12566 rad, so 11.2° relative to the pelvis;
+ *  docs/model.md §8). 0 never releases: every shortfall is then
+ *  SM_E_INFEASIBLE. */
 SM_API sm_status sm_solver_set_rotation_tolerance(sm_solver *solver,
                                                   double max_rad);
 
@@ -1347,7 +1352,11 @@ SM_API sm_status sm_solver_failure_level(const sm_solver *solver,
                                          sm_body *body, double *demand);
 /** The net external moment at L5-S1 (N m, flexion +; as
  *  sm_result_external_moment()) of the task the latest sm_solve() failed
- *  on, in the configuration the iteration ended in.
+ *  on, in the task's prescribed posture (every body at its prescribed
+ *  rotation, the passive spine undeformed: a refusal may have turned the
+ *  thorax, and the load with it, before it gave up); when a comparator
+ *  (SM_METHOD_SLFBD, SM_METHOD_EMG) failed after the KD answered, in the
+ *  KD's answer.
  *  @return SM_OK, or SM_E_INVALID when the latest failure was not of an
  *          analysis that started (or @p solver is NULL). */
 SM_API sm_status sm_solver_failure_external_moment(const sm_solver *solver,
@@ -1369,9 +1378,14 @@ SM_API sm_status sm_solver_failure_strength_demand(const sm_solver *solver,
                                                    sm_body *body);
 /** The posture departure a posture_bound refusal of sm_solve() would have
  *  needed: how far the refused level would have had to turn from its
- *  prescribed rotation (rad, flexion +: a level short of flexion turns into
- *  extension, < 0) and the bound it passes (the rotation tolerance,
- *  sm_solver_set_rotation_tolerance()).
+ *  prescribed rotation relative to the pelvis, or the segment below a
+ *  vertebra bend from its prescribed angle (rad, flexion +, signed as the
+ *  iteration found it, or, where the refusal came before releasing, the
+ *  way the level's muscles pull: a level short of flexion turns into
+ *  extension, < 0), and the bound it passes (the posture bound of
+ *  sm_solver_set_rotation_tolerance(): the tolerance for a segment, 11.2 /
+ *  7.2 of it relative to the pelvis). The refusal's reason names which:
+ *  "turn T12 …" or "bend the T12-L1 segment …".
  *  @param solver the solver sm_solve() failed on.
  *  @param departure receives the departure (rad); may be NULL.
  *  @param bound receives the bound (rad, > 0); may be NULL.

@@ -35,6 +35,7 @@ void failure_clear(solver_failure *f)
     memset(f, 0, sizeof *f);
     f->code = SM_FAILURE_NONE;
     f->body = -1;
+    f->segment_body = -1;
     f->strength_body = -1;
 }
 
@@ -55,13 +56,15 @@ void failure_note_shortfall(solver_failure *f, int body, double required,
                     ? INFINITY
                     : required / capacity;
     f->posture = 0;
+    f->segment_body = -1;
 }
 
-void failure_note_posture(solver_failure *f, int body, double deviation,
-                          double tolerance)
+void failure_note_posture(solver_failure *f, int body, int segment_body,
+                          double deviation, double tolerance)
 {
     f->body = body;
     f->posture = 1;
+    f->segment_body = segment_body;
     f->deviation = deviation;
     f->tolerance = tolerance;
 }
@@ -131,6 +134,18 @@ static void no_direction_clause(const solver_failure *f, char *buf, size_t size)
         share);
 }
 
+/* "turn T12 8.7 deg" or "bend the T12-L1 segment 8.7 deg" */
+static void departure_clause(const solver_failure *f, char *buf, size_t size)
+{
+    if (f->segment_body >= 0)
+        put(buf, size, "bend the %s-%s segment %.1f deg",
+            body_label(f->segment_body), body_label(f->segment_body - 1),
+            deg(fabs(f->deviation)));
+    else
+        put(buf, size, "turn %s %.1f deg", body_label(f->body),
+            deg(fabs(f->deviation)));
+}
+
 /* The plain reason of a refusal on a level: the posture bound first when
  * the level's fascicles give none of the way it lacked (the posture, not
  * their strength, is what the task is beyond), the demand first
@@ -148,18 +163,19 @@ static void refusal_reason(const solver_failure *f, char *r, size_t n)
                                      "strength in this posture"
                                    : "the lift cannot be held in this "
                                      "posture";
+    char turn[64] = "";
+    if (bound && isfinite(f->deviation))
+        departure_clause(f, turn, sizeof turn);
     if (bound && isfinite(f->deviation) && !strength)
         put(r, n,
-            "the spine would have to turn %s %.1f deg from the posture, "
-            "beyond the %.1f deg bound: %s; %s",
-            body_label(f->body), deg(fabs(f->deviation)), deg(f->tolerance),
-            head, verdict);
+            "the spine would have to %s from the posture, beyond the %.1f "
+            "deg bound: %s; %s",
+            turn, deg(f->tolerance), head, verdict);
     else if (bound && isfinite(f->deviation))
         put(r, n,
-            "%s, and the spine would have to turn %s %.1f deg from the "
-            "posture, beyond the %.1f deg bound: %s",
-            head, body_label(f->body), deg(fabs(f->deviation)),
-            deg(f->tolerance), verdict);
+            "%s, and the spine would have to %s from the posture, beyond "
+            "the %.1f deg bound: %s",
+            head, turn, deg(f->tolerance), verdict);
     else if (bound)
         put(r, n,
             "%s, and the spine has no stiffness there to carry the rest: %s",
@@ -264,10 +280,10 @@ sm_status sm_solver_failure_posture(const sm_solver *s, double *departure,
     if (!names_level(s) || s->failure.code != SM_FAILURE_POSTURE_BOUND
         || !isfinite(s->failure.deviation))
         return SM_E_INVALID;
-    /* the level turns the way its muscles pull: away from the moment it
-     * lacked (a level short of flexion turns into extension, -) */
+    /* signed as noted: the departure the iteration found, or the one the
+     * FE tangent predicted the way the level's muscles pull */
     if (departure)
-        *departure = copysign(fabs(s->failure.deviation), -s->failure.required);
+        *departure = s->failure.deviation;
     if (bound)
         *bound = s->failure.tolerance;
     if (body)

@@ -18,7 +18,10 @@ typedef struct solver_failure {
     double required;    /* N m, the moment it needed of its fascicles */
     double demand;      /* required over the capacity that way; inf: none */
     int posture;        /* 1: the latest note was the posture bound's */
-    double deviation;   /* rad, how far it would have turned (posture) */
+    int segment_body;   /* posture: the upper vertebra of the segment that
+                         * departs too far, -1: the level's own rotation */
+    double deviation;   /* rad, signed, how far it would have turned or the
+                         * segment bent (posture) */
     double tolerance;   /* rad, the bound it would have passed (posture) */
     int has_external;   /* the analysis started: external_nm is known */
     double external_nm; /* N m, net external moment at L5-S1 */
@@ -44,13 +47,15 @@ void failure_note_shortfall(solver_failure *f, int body, double required,
                             double capacity);
 
 /* After a shortfall note on @p body: releasing it would take it @p
- * deviation (rad; inf when the spine has no stiffness there) from its
- * prescribed rotation, beyond @p tolerance (rad). */
-void failure_note_posture(solver_failure *f, int body, double deviation,
-                          double tolerance);
+ * deviation (rad, signed, flexion +; inf when the spine has no stiffness
+ * there) from its prescribed rotation relative to the pelvis, or, with
+ * @p segment_body >= 0, bend the segment below @p segment_body that far
+ * from its prescribed angle, beyond @p tolerance (rad; kd_posture_excess). */
+void failure_note_posture(solver_failure *f, int body, int segment_body,
+                          double deviation, double tolerance);
 
 /* The net external moment at L5-S1 (N m) of the task in the state the KD
- * iteration ended in (kd_external_l5s1), and every level's strength demand
+ * prescribed posture (kd_external_l5s1_prescribed), and every level's strength demand
  * of the engine's present forces (the forces it ended with). */
 struct kd_engine; /* kd_engine.h */
 void failure_note_external(solver_failure *f, const struct kd_engine *s,

@@ -155,6 +155,13 @@ double kd_external_l5s1(const resolved_task *t, const frame_model *m,
     return moment[SM_LEVEL_L5_S1];
 }
 
+double kd_external_l5s1_prescribed(const resolved_task *t, const frame_model *m)
+{
+    frame_state rigid;
+    frame_state_rigid(m, t->theta, &rigid);
+    return kd_external_l5s1(t, m, &rigid);
+}
+
 /* The task's hand point in state st, as an offset in the thorax's
  * reference orientation; kept in the solver, so the result can say where
  * the load acted. */
@@ -813,8 +820,7 @@ static sm_status kd_fe_half(kd_engine *s, const resolved_task *t,
         return st;
     if (k->rel.mask
         && kd_release_check(s, &k->rel, &sol->state, theta,
-                            KD_RELEASE_ABORT_FOUND
-                                * s->def->rotation_tolerance_rad)
+                            KD_RELEASE_ABORT_FOUND)
                != SM_OK)
         return SM_E_INFEASIBLE;
     *reaction = max_level_reaction(&sol->report, NULL);
@@ -1013,8 +1019,7 @@ static sm_status kd_finish(kd_engine *s, const resolved_task *t,
     st = kd_wrap_hold_check(s, &sol->state);
     if (st != SM_OK)
         return st;
-    return kd_release_check(s, &k->rel, &sol->state, theta,
-                            s->def->rotation_tolerance_rad);
+    return kd_release_check(s, &k->rel, &sol->state, theta, 1.0);
 }
 
 /* The KD iteration from kd_start's point (kd_iteration, kd_finish). */

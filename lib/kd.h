@@ -27,6 +27,14 @@ void kd_hand_point(const resolved_task *t, const frame_model *m,
 double kd_external_l5s1(const resolved_task *t, const frame_model *m,
                         const frame_state *st);
 
+/* The same in the task's prescribed posture: every body at its prescribed
+ * rotation, the passive spine undeformed (frame_state_rigid).  A refusal
+ * reports this moment, the task's, rather than that of the configuration
+ * the iteration ended in (a released vertebra may have turned the thorax,
+ * and the load with it, before the iteration gave up). */
+double kd_external_l5s1_prescribed(const resolved_task *t,
+                                   const frame_model *m);
+
 /* Recomputes every fascicle's path, passive force and bounds in st. */
 void kd_update_geometry(kd_engine *s, const frame_state *st);
 

@@ -94,7 +94,10 @@ int kd_release_levels(kd_engine *s, kd_release *r,
                      "%.2f deg",
                      deg(estimate), deg(s->def->rotation_tolerance_rad));
         shortfall_message(s, r, b, tail);
-        failure_note_posture(s->failure, b, estimate,
+        /* it would turn the way its muscles pull: away from the moment it
+         * lacked (a level short of extension turns into flexion, +) */
+        failure_note_posture(s->failure, b, -1,
+                             copysign(estimate, -(r->capacity[b] + r->lack[b])),
                              s->def->rotation_tolerance_rad);
         return 0;
     }
@@ -163,25 +166,71 @@ void kd_release_hold(kd_engine *s, const kd_release *r, int body, double omega,
     }
 }
 
+double kd_posture_excess(const double dev[FRAME_NBODY], double tol,
+                         kd_posture_worst *worst)
+{
+    double excess = 0.0;
+    *worst = (kd_posture_worst){
+        .body = -1, .segment = 0, .departure = 0.0, .bound = tol};
+    for (int b = 1; b < FRAME_NBODY; b++) {
+        double segment = dev[b] - dev[b - 1];
+        double span_bound = tol * KD_LORDOSIS_PER_SEGMENT;
+        if (fabs(segment) > excess * tol) {
+            excess = fabs(segment) / tol;
+            *worst = (kd_posture_worst){b, 1, segment, tol};
+        }
+        if (fabs(dev[b]) > excess * span_bound) {
+            excess = fabs(dev[b]) / span_bound;
+            *worst = (kd_posture_worst){b, 0, dev[b], span_bound};
+        }
+    }
+    return excess;
+}
+
+/* The released vertebra a departure beyond the bound belongs to: the body
+ * itself, or of a segment's two vertebrae the released one that departs
+ * more (a held neighbour departs 0). */
+static int departing_body(const kd_release *r, const kd_posture_worst *w,
+                          const double dev[FRAME_NBODY])
+{
+    int below = w->body - 1;
+    if (w->segment && kd_released(r, below)
+        && (!kd_released(r, w->body) || fabs(dev[below]) > fabs(dev[w->body])))
+        return below;
+    return w->body;
+}
+
 sm_status kd_release_check(kd_engine *s, const kd_release *r,
                            const frame_state *st,
-                           const double theta[FRAME_NBODY], double allowed)
+                           const double theta[FRAME_NBODY], double factor)
 {
-    for (int b = 1; b < FRAME_NBODY; b++) {
-        double dev = st->q[b][2] - theta[b];
-        if (!kd_released(r, b) || fabs(dev) <= allowed)
-            continue;
-        char tail[160];
+    double dev[FRAME_NBODY] = {0.0};
+    for (int b = 1; b < FRAME_NBODY; b++)
+        if (kd_released(r, b))
+            dev[b] = st->q[b][2] - theta[b];
+    double tol = s->def->rotation_tolerance_rad;
+    kd_posture_worst w;
+    if (kd_posture_excess(dev, tol, &w) <= factor)
+        return SM_OK;
+    char tail[200];
+    if (w.segment)
+        snprintf(tail, sizeof tail,
+                 "the passive spine carries the rest with the %s-%s segment "
+                 "%.2f deg from its prescribed angle, beyond the tolerance of "
+                 "%.2f deg",
+                 body_label(w.body), body_label(w.body - 1), deg(w.departure),
+                 deg(w.bound));
+    else
         snprintf(tail, sizeof tail,
                  "the passive spine carries the rest %.2f deg from the "
-                 "prescribed rotation, beyond the tolerance of %.2f deg",
-                 deg(dev), deg(s->def->rotation_tolerance_rad));
-        shortfall_message(s, r, b, tail);
-        failure_note_posture(s->failure, b, dev,
-                             s->def->rotation_tolerance_rad);
-        return SM_E_INFEASIBLE;
-    }
-    return SM_OK;
+                 "prescribed rotation relative to the pelvis, beyond the "
+                 "bound of %.2f deg",
+                 deg(w.departure), deg(w.bound));
+    int body = departing_body(r, &w, dev);
+    shortfall_message(s, r, body, tail);
+    failure_note_posture(s->failure, body, w.segment ? w.body : -1, w.departure,
+                         w.bound);
+    return SM_E_INFEASIBLE;
 }
 
 sm_status kd_release_failed(kd_engine *s, const kd_release *r, const char *why)

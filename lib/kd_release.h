@@ -2,8 +2,8 @@
  * inserted on a vertebra cannot supply the moment its prescribed rotation
  * needs, the iteration frees that rotation: the fascicles stay at the
  * capacity they lacked and the passive spine carries the rest, which moves
- * the vertebra off its prescription by at most def.rotation_tolerance_rad.
- * Private. */
+ * the vertebra off its prescription, within the posture bound
+ * (kd_posture_excess).  Private. */
 #ifndef SM_KD_RELEASE_H
 #define SM_KD_RELEASE_H
 #include "kd_engine.h"
@@ -25,8 +25,9 @@
 /* A vertebra predicted (by the FE tangent) this many tolerances away is
  * not released... */
 #define KD_RELEASE_ABORT 3.0
-/* ... and a released one found this many tolerances away during the
- * iteration ends it: a freed rotation moves toward its final value. */
+/* ... and released ones found this many times beyond the posture bound
+ * (kd_posture_excess) during the iteration end it: a freed rotation moves
+ * toward its final value. */
 #define KD_RELEASE_ABORT_FOUND 1.5
 
 typedef struct kd_release {
@@ -93,11 +94,33 @@ void kd_release_hold(kd_engine *s, const kd_release *r, int body, double omega,
 int kd_release_undo_passing(kd_release *r, frame_state *st,
                             const double theta[FRAME_NBODY], int it);
 
-/* SM_E_INFEASIBLE, with a message naming the level, when a released
- * vertebra of st lies more than `allowed` (rad) from theta; else SM_OK. */
+/* The posture bound (docs/model.md 8), on a configuration whose vertebrae
+ * depart dev[b] (rad, flexion +; 0 for one held at its prescription and
+ * for the pelvis, body 0) from their prescribed rotations:
+ * - each segment, the angle between body b and the one below it, within
+ *   the rotation tolerance tol: two SDs of the least variable lumbar
+ *   segment in standing, L1-L2's 3.6 deg;
+ * - each vertebra relative to the pelvis, which is the lordosis from it to
+ *   the sacrum, within tol * KD_LORDOSIS_PER_SEGMENT: one SD of the whole
+ *   lordosis T12-S1 in standing, 11.2 deg, with the default 7.2 deg.
+ * Returns the largest departure over its bound (0 when nothing departs)
+ * and describes that one in *worst. */
+#define KD_LORDOSIS_PER_SEGMENT (11.2 / 7.2)
+typedef struct kd_posture_worst {
+    int body;         /* the vertebra, the upper one of a segment */
+    int segment;      /* 1: the segment below body; 0: body to the pelvis */
+    double departure; /* rad, signed, flexion + */
+    double bound;     /* rad */
+} kd_posture_worst;
+double kd_posture_excess(const double dev[FRAME_NBODY], double tol,
+                         kd_posture_worst *worst);
+
+/* SM_E_INFEASIBLE, with a message naming the released level, when the
+ * released vertebrae of st pass `factor` times the posture bound
+ * (kd_posture_excess) of the rotation tolerance; else SM_OK. */
 sm_status kd_release_check(kd_engine *s, const kd_release *r,
                            const frame_state *st,
-                           const double theta[FRAME_NBODY], double allowed);
+                           const double theta[FRAME_NBODY], double factor);
 
 /* SM_E_INFEASIBLE with a message naming the first released level and why
  * releasing it gave no answer. */

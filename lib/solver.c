@@ -397,9 +397,9 @@ static sm_status solve_model(sm_solver *s, const resolved_task *t,
                        "sm_solve: out of memory for the result");
     kd_solution sol;
     sm_status st = kd_solve(&s->kd, t, &sol);
-    if (st != SM_OK) /* kd_start set sol.state: where the iteration ended */
+    if (st != SM_OK) /* the task's moment, in its prescribed posture */
         failure_note_external(&s->failure, &s->kd,
-                              kd_external_l5s1(t, &s->model, &sol.state));
+                              kd_external_l5s1_prescribed(t, &s->model));
     if (st == SM_OK) {
         result_set_method(r, SM_METHOD_KD, s->def.cut);
         kd_fill_result(&s->kd, &sol, r);
@@ -446,7 +446,7 @@ sm_status solver_solve_kd(sm_solver *s, const sm_loadcase *lc, kd_solution *sol)
     sm_status st = kd_solve(&s->kd, &t, sol);
     if (st != SM_OK) /* as sm_solve: the failure's kind and moment */
         failure_note_external(&s->failure, &s->kd,
-                              kd_external_l5s1(&t, &s->model, &sol->state));
+                              kd_external_l5s1_prescribed(&t, &s->model));
     if (st == SM_OK)
         s->errmsg[0] = '\0';
     else

@@ -6,6 +6,7 @@
 #define SM_TESTS_FIXTURE_H
 
 #include <CUnit/Basic.h>
+#include <math.h>
 
 #include "spinemech.h"
 
@@ -23,6 +24,26 @@ static inline void fixture_open(fixture *f)
     CU_ASSERT_EQUAL_FATAL(sm_loadcase_create(&f->lc), SM_OK);
     CU_ASSERT_EQUAL_FATAL(sm_solver_create(f->spine, f->muscles, &f->solver),
                           SM_OK);
+}
+
+/* The posture bound (docs/model.md section 8) on an answered result with
+ * rotation tolerance tol (rad): each segment, the angle between a vertebra
+ * and the body below it, within tol of its prescribed angle, and each
+ * vertebra within tol * 11.2 / 7.2 of its prescribed rotation relative to
+ * the pelvis (whose rotation is the prescribed one). */
+#define POSTURE_LORDOSIS_PER_SEGMENT (11.2 / 7.2)
+static inline int posture_within_bound(const sm_result *r, double tol)
+{
+    double below = 0.0; /* the sacrum departs nothing */
+    for (int b = SM_BODY_L5; b <= SM_BODY_T12; b++) {
+        double dev = 0.0;
+        if (sm_result_rotation_deviation(r, (sm_body)b, &dev) != SM_OK
+            || fabs(dev - below) > tol
+            || fabs(dev) > tol * POSTURE_LORDOSIS_PER_SEGMENT)
+            return 0;
+        below = dev;
+    }
+    return 1;
 }
 
 static inline void fixture_close(fixture *f)

@@ -253,6 +253,74 @@ static void test_refusal_posture_bound(void)
     fixture_close(&f);
 }
 
+/* The posture bound is on segments and on each vertebra relative to the
+ * pelvis (docs/model.md section 8).  Upright with 300 N held 600 mm in
+ * front (187 N m at L5-S1, within the reference man's 200 N m) the
+ * released thorax ends 8.7 deg flexed relative to the pelvis, beyond 7.2,
+ * with no segment more than 3.8 deg from its prescribed angle: answered
+ * since the bound was put on segments (refused as T12 8.68 deg before). */
+static void test_posture_bound_is_on_segments(void)
+{
+    fixture f;
+    fixture_open(&f);
+    sm_solver_def def;
+    CU_ASSERT_EQUAL_FATAL(sm_solver_get_def(f.solver, &def), SM_OK);
+    set_reach(&f, 300.0, 0.6);
+    sm_status st;
+    sm_result *r = solve(&f, &st);
+    CU_ASSERT_EQUAL_FATAL(st, SM_OK);
+    double t12 = 0.0, worst_segment = 0.0, below = 0.0;
+    for (int b = SM_BODY_L5; b <= SM_BODY_T12; b++) {
+        double dev = 0.0;
+        CU_ASSERT_EQUAL(sm_result_rotation_deviation(r, (sm_body)b, &dev),
+                        SM_OK);
+        worst_segment = fmax(worst_segment, fabs(dev - below));
+        below = dev;
+        t12 = dev;
+    }
+    CU_ASSERT_TRUE(fabs(t12) > def.rotation_tolerance_rad);
+    CU_ASSERT_TRUE(worst_segment <= def.rotation_tolerance_rad);
+    CU_ASSERT_TRUE(posture_within_bound(r, def.rotation_tolerance_rad));
+    double departure = 0.0;
+    sm_body at = SM_BODY_S1;
+    CU_ASSERT_EQUAL(sm_result_posture_departure(r, &departure, &at), SM_OK);
+    CU_ASSERT_EQUAL(at, SM_BODY_T12);
+    CU_ASSERT_DOUBLE_EQUAL(departure, t12, 0.0);
+    sm_result_free(r);
+    fixture_close(&f);
+}
+
+/* A refusal reports the task's moment in its prescribed posture, not that
+ * of the configuration the iteration gave up in: without releases (strict
+ * KD, which ends this one saturated at the iteration cap: no_convergence)
+ * and after releasing vertebrae that turned the thorax 27.8 deg
+ * (posture_bound), the same task reports the same moment. */
+static void test_refusal_moment_is_the_tasks(void)
+{
+    fixture f;
+    fixture_open(&f);
+    CU_ASSERT_EQUAL(sm_loadcase_set_trunk_flexion(f.lc, 15.0 * DEG), SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_hand_load(f.lc, 600.0), SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_hand_distance(f.lc, 0.5), SM_OK);
+    double moment[2] = {NAN, NAN};
+    const double tolerance[2] = {0.0, 7.2 * DEG};
+    for (int k = 0; k < 2; k++) {
+        CU_ASSERT_EQUAL(
+            sm_solver_set_rotation_tolerance(f.solver, tolerance[k]), SM_OK);
+        sm_status st;
+        sm_result *r = solve(&f, &st);
+        CU_ASSERT_NOT_EQUAL(st, SM_OK);
+        sm_result_free(r);
+        CU_ASSERT_EQUAL(sm_solver_failure_external_moment(f.solver, &moment[k]),
+                        SM_OK);
+    }
+    CU_ASSERT_EQUAL(sm_solver_failure_code(f.solver), SM_FAILURE_POSTURE_BOUND);
+    /* 600 N at 500 mm is 300 N m; the upper body's flexion moment adds */
+    CU_ASSERT_TRUE(moment[0] > 300.0);
+    CU_ASSERT_DOUBLE_EQUAL(moment[0], moment[1], 1e-9);
+    fixture_close(&f);
+}
+
 /* What every refusal on a level carries (issue 21's done-when: its
  * level, the demand in %, the external moment, an error_code), also where
  * the level's fascicles give none of the way it lacked: a finite strength
@@ -279,11 +347,11 @@ static int check_refusal_fields(const sm_solver *s, double bound_rad,
         CU_ASSERT_TRUE(demand <= 1.0 + 1e-9);
     }
     CU_ASSERT_EQUAL(sm_solver_failure_external_moment(s, &external), SM_OK);
-    /* the moment of the configuration the refusal reached: a posture_bound
-     * refusal has turned the spine back (15 deg, 600 N at 500 mm: L2
-     * -12.9 deg, 285.1 of 300 N m), a beyond_strength one barely */
-    double share = code == SM_FAILURE_POSTURE_BOUND ? 0.9 : 0.99;
-    CU_ASSERT_TRUE(isfinite(external) && external > share * load_moment);
+    /* the task's moment in its prescribed posture, whatever configuration
+     * the refusal reached (15 deg, 600 N at 500 mm: 334.5 N m, where the
+     * configuration the iteration gave up in had 285.1 N m); the upper
+     * body's share is flexion at these postures */
+    CU_ASSERT_TRUE(isfinite(external) && external > load_moment);
     const char *reason = sm_solver_failure_reason(s);
     char percent[16];
     snprintf(percent, sizeof percent, " %.0f %% ", 100.0 * demand);
@@ -296,11 +364,16 @@ static int check_refusal_fields(const sm_solver *s, double bound_rad,
     if (code == SM_FAILURE_POSTURE_BOUND) {
         CU_ASSERT_EQUAL(posture, SM_OK);
         CU_ASSERT_EQUAL(turned, level);
-        CU_ASSERT_DOUBLE_EQUAL(bound, bound_rad, 1e-15);
+        /* a segment's bound, or a vertebra's relative to the pelvis */
+        CU_ASSERT_TRUE(fabs(bound - bound_rad) <= 1e-15
+                       || fabs(bound - bound_rad * POSTURE_LORDOSIS_PER_SEGMENT)
+                              <= 1e-15);
         CU_ASSERT_TRUE(fabs(departure) > bound);
         if (!isfinite(there)) { /* the posture first, then the muscles */
-            CU_ASSERT_EQUAL(
-                strncmp(reason, "the spine would have to turn ", 29), 0);
+            CU_ASSERT_TRUE(
+                strncmp(reason, "the spine would have to turn ", 29) == 0
+                || strncmp(reason, "the spine would have to bend the ", 33)
+                       == 0);
             CU_ASSERT_TRUE(departure < 0.0); /* short of flexion: extends */
         }
     } else {
@@ -496,6 +569,8 @@ int main(void)
          test_released_levels_are_at_capacity},
         {"refusal beyond strength", test_refusal_beyond_strength},
         {"refusal beyond the posture bound", test_refusal_posture_bound},
+        {"posture bound is on segments", test_posture_bound_is_on_segments},
+        {"refusal moment is the task's", test_refusal_moment_is_the_tasks},
         {"every refusal has a finite demand",
          test_every_refusal_has_a_finite_demand},
         {"refusals of the grid corner", test_refusals_of_the_grid_corner},

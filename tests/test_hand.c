@@ -301,12 +301,7 @@ static void test_heavy_upright_reach(void)
     double before[2] = {0.0, 0.0};
     for (double hand = 0.0; hand <= 200.0; hand += 20.0) {
         sm_result *r = solve_at(&f, 0.0, hand, 1, 0.55);
-        for (int b = SM_BODY_L5; b <= SM_BODY_T12; b++) {
-            double dev = 0.0;
-            CU_ASSERT_EQUAL(sm_result_rotation_deviation(r, (sm_body)b, &dev),
-                            SM_OK);
-            CU_ASSERT_TRUE(fabs(dev) <= tol);
-        }
+        CU_ASSERT_TRUE(posture_within_bound(r, tol));
         for (int k = 0; k < 2; k++) {
             sm_disc_load d;
             CU_ASSERT_EQUAL(
@@ -373,12 +368,7 @@ static void test_released_runs_settle(void)
             continue;
         }
         CU_ASSERT_TRUE(sm_result_converged(r));
-        for (int b = SM_BODY_L5; b <= SM_BODY_T12; b++) {
-            double dev = 0.0;
-            CU_ASSERT_EQUAL(sm_result_rotation_deviation(r, (sm_body)b, &dev),
-                            SM_OK);
-            CU_ASSERT_TRUE(fabs(dev) <= def.rotation_tolerance_rad);
-        }
+        CU_ASSERT_TRUE(posture_within_bound(r, def.rotation_tolerance_rad));
         sm_result_free(r);
     }
     fixture_close(&f);

@@ -420,8 +420,10 @@ static void test_released_vertebrae_upright_lift(void)
     CU_ASSERT_EQUAL(sm_solver_set_rotation_tolerance(s, 0.5 * worst_dev),
                     SM_OK);
     CU_ASSERT_EQUAL(sm_solve(s, lc, &r), SM_E_INFEASIBLE);
-    CU_ASSERT_PTR_NOT_NULL(strstr(sm_solver_errmsg(s), "deg from the "
-                                                       "prescribed rotation"));
+    CU_ASSERT_TRUE(strstr(sm_solver_errmsg(s), "deg from the prescribed "
+                                               "rotation")
+                   || strstr(sm_solver_errmsg(s), "deg from its prescribed "
+                                                  "angle"));
     CU_ASSERT_PTR_NOT_NULL(strstr(sm_solver_errmsg(s), "tolerance"));
 
     fixture_close(&f);
