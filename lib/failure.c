@@ -69,13 +69,16 @@ void failure_note_posture(solver_failure *f, int body, int segment_body,
     f->tolerance = tolerance;
 }
 
-void failure_note_external(solver_failure *f, const kd_engine *s,
-                           double external_nm)
+void failure_note_levels(solver_failure *f, const kd_engine *s)
+{
+    for (int b = SM_BODY_L5; b < FRAME_NBODY; b++)
+        f->level_demand[b] = demand_level(s, b);
+}
+
+void failure_note_external(solver_failure *f, double external_nm)
 {
     f->external_nm = external_nm;
     f->has_external = isfinite(f->external_nm);
-    for (int b = SM_BODY_L5; b < FRAME_NBODY; b++)
-        f->level_demand[b] = demand_level(s, b);
 }
 
 /* The refusal's strength demand: the refused level's required moment over

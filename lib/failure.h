@@ -25,8 +25,8 @@ typedef struct solver_failure {
     double tolerance;   /* rad, the bound it would have passed (posture) */
     int has_external;   /* the analysis started: external_nm is known */
     double external_nm; /* N m, net external moment at L5-S1 */
-    /* every level's demand (demand_level) in the state the iteration ended
-     * in, with has_external */
+    /* every level's demand (demand_level) in the state the first KD run
+     * of a failed analysis ended in (failure_note_levels) */
     double level_demand[FRAME_NBODY];
     /* the refusal's strength demand (failure_finish): the largest finite
      * demand of a level, the refused level's required over capacity when
@@ -54,12 +54,15 @@ void failure_note_shortfall(solver_failure *f, int body, double required,
 void failure_note_posture(solver_failure *f, int body, int segment_body,
                           double deviation, double tolerance);
 
-/* The net external moment at L5-S1 (N m) of the task in the state the KD
- * prescribed posture (kd_external_l5s1_prescribed), and every level's strength demand
- * of the engine's present forces (the forces it ended with). */
+/* Every level's strength demand of the engine's present forces
+ * (demand_level): kd_solve notes it when its first run fails, in the state
+ * that run ended in, before it tries the task again in load steps. */
 struct kd_engine; /* kd_engine.h */
-void failure_note_external(solver_failure *f, const struct kd_engine *s,
-                           double external_nm);
+void failure_note_levels(solver_failure *f, const struct kd_engine *s);
+
+/* The net external moment at L5-S1 (N m) of the task in its prescribed
+ * posture (kd_external_l5s1_prescribed). */
+void failure_note_external(solver_failure *f, double external_nm);
 
 /* Completes the record after sm_solve failed with @p status: the code,
  * the plain reason, and the solver's message rewritten as "<reason> (net

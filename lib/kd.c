@@ -490,6 +490,8 @@ typedef struct kd_run_state {
     double previous_change; /* that of the step before */
     int saturated;          /* a level lacked moment in it */
     int warm;               /* the run started from the stored analysis */
+    int stepping;           /* a load step of kd_solve_by_load_steps: warm,
+                             * and it may release */
     int abandoned;          /* warm, and it came to a release: redone cold */
     int persistent;         /* a level has lacked moment long enough */
     double settle_mark;     /* force change at the last settling check */
@@ -844,7 +846,7 @@ static int kd_try_release(kd_engine *s, kd_run_state *k, const kd_solution *sol,
     if (!k->saturated || !(s->def->rotation_tolerance_rad > 0.0)
         || !(settled || k->persistent))
         return 0;
-    if (k->warm) {
+    if (k->warm && !k->stepping) {
         /* kd_solve gives a released case the cold answer (which vertebrae
          * saturate first depends on the path): stop here rather than
          * after a whole released warm run */
@@ -1022,6 +1024,11 @@ static sm_status kd_finish(kd_engine *s, const resolved_task *t,
     return kd_release_check(s, &k->rel, &sol->state, theta, 1.0);
 }
 
+/* How a run starts (kd_run): from the passive spine, from the stored
+ * analysis (kd_solve's warm start: abandoned if it comes to a release), or
+ * from the stored analysis as a load step (it may release). */
+enum { KD_START_COLD = 0, KD_START_WARM = 1, KD_START_STEP = 2 };
+
 /* The KD iteration from kd_start's point (kd_iteration, kd_finish). */
 static sm_status kd_run(kd_engine *s, const resolved_task *t,
                         const double theta[FRAME_NBODY], int warm,
@@ -1032,6 +1039,7 @@ static sm_status kd_run(kd_engine *s, const resolved_task *t,
     kd_accel_init(&k.accel);
     kd_start(s, theta, warm, sol, k.omega);
     k.warm = warm;
+    k.stepping = warm == KD_START_STEP;
     int stop = 0;
     for (int it = 1; it <= s->def->max_iter && !stop; it++) {
         sm_status st = kd_iteration(s, t, theta, it, &k, sol, &stop);
@@ -1043,28 +1051,94 @@ static sm_status kd_run(kd_engine *s, const resolved_task *t,
     return kd_finish(s, t, theta, &k, stop, sol);
 }
 
+/* The analysis of the stored start (kd_solve's warm-start cache) becomes
+ * the one in sol: the next warm run starts from it. */
+static void kd_store_start(kd_engine *s, const double theta[FRAME_NBODY],
+                           const kd_solution *sol)
+{
+    s->warm_valid = 1;
+    s->warm_def = *s->def;
+    memcpy(s->warm_theta, theta, sizeof s->warm_theta);
+    frame_state_rigid(s->model, theta, &s->warm_rigid);
+    s->warm_state = sol->state;
+    memcpy(s->warm_omega, s->run_omega, sizeof s->warm_omega);
+    s->warm_released = sol->released;
+    for (int i = 0; i < s->nmuscle; i++)
+        s->ms[i].warm_force = s->ms[i].force;
+}
+
+/* The load steps of kd_solve_by_load_steps, as fractions of the hand
+ * load.  Halving a failing step instead (down to 1/32, at most 12 runs)
+ * answered 2 more of the 24,453-task grid of docs/model.md 8.5, the
+ * refusals' CPU time going from 79 s to 245 s. */
+static const double kd_load_steps[] = {0.5, 0.75, 0.9, 1.0};
+
+/* Which vertebrae a run releases, and so whether it answers, depends on
+ * its path (docs/model.md 8): a cold run may end on a level that only a
+ * transient of its iteration drove to its capacity (a 100 kg man at 15 deg
+ * holding 295 N 600 mm out is answered with T12 at 76 % of its capacity;
+ * with 300 N the cold run released T12 at 100.2 % and it turned away).
+ * Before refusing, the task is solved again in load steps, each run
+ * starting from the answer of the step before: an answer so found is an
+ * equilibrium of the task within every bound, which disproves the
+ * refusal.  Any failing step ends it. */
+static sm_status kd_solve_by_load_steps(kd_engine *s, const resolved_task *t,
+                                        kd_solution *sol)
+{
+    resolved_task step = *t;
+    size_t n = sizeof kd_load_steps / sizeof kd_load_steps[0];
+    for (size_t k = 0; k < n; k++) {
+        step.hand_load = kd_load_steps[k] * t->hand_load;
+        sm_status st = kd_run(s, &step, t->theta,
+                              k == 0 ? KD_START_COLD : KD_START_STEP, sol);
+        if (st != SM_OK)
+            return st;
+        kd_store_start(s, t->theta, sol);
+    }
+    return SM_OK;
+}
+
+/* A refusal of a task with a hand load is tried again in load steps
+ * (kd_solve_by_load_steps); when they fail too, the first run's refusal
+ * stands: its message and failure record.  A run without convergence is
+ * not: the iteration cap is the user's (sm_solver_set_tolerance), and
+ * the steps' runs would take it several times over. */
+static sm_status kd_retry_by_load_steps(kd_engine *s, const resolved_task *t,
+                                        sm_status first, kd_solution *sol)
+{
+    if (first != SM_OK)
+        failure_note_levels(s->failure, s);
+    if (first != SM_E_INFEASIBLE || !(t->hand_load > 0.0))
+        return first;
+    char msg[KD_MSG_LEN];
+    memcpy(msg, s->msg, sizeof msg);
+    solver_failure failure = *s->failure;
+    kd_solution refused = *sol;
+    sm_status st = kd_solve_by_load_steps(s, t, sol);
+    s->warm_valid = 0; /* the cache held the steps, not the user's start */
+    if (st == SM_OK)
+        return SM_OK;
+    memcpy(s->msg, msg, sizeof msg);
+    *s->failure = failure;
+    *sol = refused;
+    return first;
+}
+
 sm_status kd_solve(kd_engine *s, const resolved_task *t, kd_solution *sol)
 {
     s->muscles = t->muscles; /* the fascicles the states belong to */
     const double *theta = t->theta;
     int warm = warm_usable(s, theta);
-    sm_status st = kd_run(s, t, theta, warm, sol);
+    sm_status st = kd_run(s, t, theta, warm ? KD_START_WARM : KD_START_COLD,
+                          sol);
     /* A failed warm start gives the cold answer, as if none.  So does one
      * that released a vertebra: which vertebrae saturate first depends on
      * the path, and a different set is a different answer. */
     if (warm && (st != SM_OK || sol->released))
-        st = kd_run(s, t, theta, 0, sol);
-    if (st == SM_OK && s->def->warm_start_max_angle_rad > 0.0) {
-        s->warm_valid = 1;
-        s->warm_def = *s->def;
-        memcpy(s->warm_theta, theta, sizeof s->warm_theta);
-        frame_state_rigid(s->model, theta, &s->warm_rigid);
-        s->warm_state = sol->state;
-        memcpy(s->warm_omega, s->run_omega, sizeof s->warm_omega);
-        s->warm_released = sol->released;
-        for (int i = 0; i < s->nmuscle; i++)
-            s->ms[i].warm_force = s->ms[i].force;
-    }
+        st = kd_run(s, t, theta, KD_START_COLD, sol);
+    st = kd_retry_by_load_steps(s, t, st, sol);
+    if (st == SM_OK && s->def->warm_start_max_angle_rad > 0.0)
+        kd_store_start(s, theta, sol);
     return st;
 }
 

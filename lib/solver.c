@@ -398,7 +398,7 @@ static sm_status solve_model(sm_solver *s, const resolved_task *t,
     kd_solution sol;
     sm_status st = kd_solve(&s->kd, t, &sol);
     if (st != SM_OK) /* the task's moment, in its prescribed posture */
-        failure_note_external(&s->failure, &s->kd,
+        failure_note_external(&s->failure,
                               kd_external_l5s1_prescribed(t, &s->model));
     if (st == SM_OK) {
         result_set_method(r, SM_METHOD_KD, s->def.cut);
@@ -411,7 +411,7 @@ static sm_status solve_model(sm_solver *s, const resolved_task *t,
         if (s->def.method != SM_METHOD_KD)
             st = slfbd_run(&s->kd, t, &sol, r);
         if (st != SM_OK)
-            failure_note_external(&s->failure, &s->kd,
+            failure_note_external(&s->failure,
                                   kd_external_l5s1(t, &s->model, &sol.state));
     }
     if (st != SM_OK) {
@@ -445,7 +445,7 @@ sm_status solver_solve_kd(sm_solver *s, const sm_loadcase *lc, kd_solution *sol)
     failure_clear(&s->failure);
     sm_status st = kd_solve(&s->kd, &t, sol);
     if (st != SM_OK) /* as sm_solve: the failure's kind and moment */
-        failure_note_external(&s->failure, &s->kd,
+        failure_note_external(&s->failure,
                               kd_external_l5s1_prescribed(&t, &s->model));
     if (st == SM_OK)
         s->errmsg[0] = '\0';

@@ -290,6 +290,41 @@ static void test_posture_bound_is_on_segments(void)
     fixture_close(&f);
 }
 
+/* Which vertebrae a run releases depends on its path: a 100 kg, 190 cm
+ * man at 15 deg holding 300 N 600 mm in front (230 N m at L5-S1, within
+ * his 270 N m) was refused at T12, 100.2 % of the thorax's extensors, by a
+ * cold run whose released thorax then turned away, while 295 N is
+ * answered with T12 at 76 %.  The load steps of kd_solve answer it. */
+static void test_refusal_retried_in_load_steps(void)
+{
+    fixture f;
+    fixture_open(&f);
+    CU_ASSERT_EQUAL(sm_loadcase_set_subject(f.lc, 100.0, 1.90, SM_SEX_MALE),
+                    SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_trunk_flexion(f.lc, 15.0 * DEG), SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_hand_load(f.lc, 300.0), SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_hand_distance(f.lc, 0.6), SM_OK);
+    sm_solver_def def;
+    CU_ASSERT_EQUAL_FATAL(sm_solver_get_def(f.solver, &def), SM_OK);
+    sm_status st;
+    sm_result *r = solve(&f, &st);
+    CU_ASSERT_EQUAL_FATAL(st, SM_OK);
+    CU_ASSERT_TRUE(sm_result_converged(r));
+    CU_ASSERT_TRUE(posture_within_bound(r, def.rotation_tolerance_rad));
+    double demand = NAN, t12 = NAN;
+    CU_ASSERT_EQUAL(sm_result_strength_demand(r, &demand, NULL), SM_OK);
+    CU_ASSERT_TRUE(demand <= 1.0);
+    CU_ASSERT_EQUAL(sm_result_level_strength_demand(r, SM_BODY_T12, &t12),
+                    SM_OK);
+    CU_ASSERT_TRUE(t12 < 0.9); /* the thorax's extensors are not the limit */
+    double moment = NAN;
+    CU_ASSERT_EQUAL(sm_result_external_moment(r, SM_LEVEL_L5_S1, &moment),
+                    SM_OK);
+    CU_ASSERT_TRUE(moment < 270.0);
+    sm_result_free(r);
+    fixture_close(&f);
+}
+
 /* A refusal reports the task's moment in its prescribed posture, not that
  * of the configuration the iteration gave up in: without releases (strict
  * KD, which ends this one saturated at the iteration cap: no_convergence)
@@ -571,6 +606,7 @@ int main(void)
         {"refusal beyond the posture bound", test_refusal_posture_bound},
         {"posture bound is on segments", test_posture_bound_is_on_segments},
         {"refusal moment is the task's", test_refusal_moment_is_the_tasks},
+        {"refusal retried in load steps", test_refusal_retried_in_load_steps},
         {"every refusal has a finite demand",
          test_every_refusal_has_a_finite_demand},
         {"refusals of the grid corner", test_refusals_of_the_grid_corner},
