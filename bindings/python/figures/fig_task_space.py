@@ -7,9 +7,7 @@ section 8), refused (a level's muscles lack the moment or the posture would
 depart beyond its bound), or no convergence.  "S" marks an answered task
 beyond the subject's trunk extension strength criterion (docs/model.md
 section 8.5), "!" a task within it that got no answer (the net external
-moment a refusal reports)."""
-
-import re
+moment a refusal reports: the task's, in its prescribed posture)."""
 
 import numpy as np
 from matplotlib.colors import ListedColormap
@@ -34,10 +32,12 @@ def classify(options):
     try:
         r = spinemech.analyze(**options)
     except spinemech.SpinemechError as exc:
-        text = str(exc)
-        found = re.search(r"net external moment (-?[0-9.]+) N m", text)
-        return (3 if "did not converge" in text else 2,
-                float(found.group(1)) if found else np.nan)
+        # the error code, not the message's words: a released run that stops
+        # settling is no_convergence ("... does not settle"); the moment is
+        # the task's in its prescribed posture (docs/model.md section 9)
+        moment = exc.external_moment_Nm
+        return (3 if exc.error_code == "no_convergence" else 2,
+                np.nan if moment is None else moment)
     departure = max(abs(l.rotation_deviation_deg) for l in r.level_residuals)
     moment = r.disc("L5-S1").external_moment_Nm
     return (1 if departure > ADJUSTED_DEG else 0), moment
