@@ -79,10 +79,14 @@ def test_refusal_without_a_direction_has_a_finite_demand(spinemech):
     assert math.isfinite(exc.strength_demand_percent)
     assert 0.0 < exc.strength_demand_percent <= 100.0
     assert exc.strength_demand_level in ("L5", "L4", "L3", "L2", "L1", "T12")
-    assert exc.posture_bound_deg == pytest.approx(0.5, rel=1e-12)
+    # the posture bound (docs/model.md section 8): a segment's is the tolerance, a
+    # vertebra's relative to the pelvis 11.2 / 7.2 of it; the reason names which
+    assert exc.posture_bound_deg in (pytest.approx(0.5, rel=1e-12),
+                                     pytest.approx(0.5 * 11.2 / 7.2, rel=1e-12))
     assert exc.posture_departure_deg < -exc.posture_bound_deg  # short of flexion: extends
     assert exc.external_moment_Nm > 60 * 0.4
-    assert exc.reason.startswith("the spine would have to turn %s " % exc.level)
+    assert (exc.reason.startswith("the spine would have to turn %s " % exc.level)
+            or exc.reason.startswith("the spine would have to bend the "))
     assert " %.0f %% " % exc.strength_demand_percent in exc.reason
     back = pickle.loads(pickle.dumps(exc))
     assert (back.strength_demand_percent, back.strength_demand_level,
