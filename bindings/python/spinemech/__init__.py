@@ -295,9 +295,12 @@ def analyze(*, trunk_flexion=None, pelvis_rotation=None, lumbar_rotation=None,
     :param max_iter: the cap of KD iterations alone (a whole number, 1 …
         10000; None: the library's default, 200), as the tool's
         ``--max-iter``; given with ``tolerance``, it replaces its third item.
-    :param rotation_tolerance: degrees a released vertebra may deviate from
-        its prescribed rotation (0 … 11.2; None: the library's default, 7.2;
-        0 never releases).
+    :param rotation_tolerance: the posture bound of a released vertebra,
+        degrees (0 … 11.2; None: the library's default, 7.2; 0 never
+        releases; docs/model.md section 8): each segment, the angle between
+        a vertebra and the body below it, within it of its prescribed
+        angle, and each vertebra within 11.2 / 7.2 of it (11.2 with the
+        default) of its prescribed rotation relative to the pelvis.
     :param body_mass: the subject's body mass, kg (30 … 200); None: 74.
     :param body_height: the subject's body height, cm (120 … 220); None: 177.
     :param sex: "male" (default) or "female". The model is scaled from its

@@ -32,10 +32,17 @@ class SpinemechError(Exception):
     refusal's strength demand, %, and where: the moment required at
     ``level`` over the capacity that way, > 100; where no muscle there gives
     that way, the largest demand of a level in the state the analysis ended
-    in), ``external_moment_Nm`` (the task's net external moment at L5-S1),
-    and for "posture_bound" ``posture_departure_deg`` and
-    ``posture_bound_deg`` (how far ``level`` would have had to turn from
-    the posture, flexion +, and the bound it passes); None where not
+    in), ``external_moment_Nm`` (the task's net external moment at L5-S1
+    in its prescribed posture: every body at its prescribed rotation, the
+    passive spine undeformed), and for "posture_bound"
+    ``posture_departure_deg`` and ``posture_bound_deg`` (the departure
+    that passes the posture bound, flexion +, signed as the iteration
+    found it: how far ``level`` would have had to turn from its prescribed
+    rotation relative to the pelvis, or how far the segment the reason
+    names ("bend the L1-L2 segment ...") would have had to bend from its
+    prescribed angle; and
+    that bound: the rotation tolerance for a segment, 11.2 / 7.2 of it for
+    a vertebra relative to the pelvis; docs/cli.md); None where not
     known.
     """
 

@@ -778,9 +778,12 @@ class Solver(_Handle):
         self._call("sm_solver_set_warm_start", float_arg("max_angle_rad", max_angle_rad))
 
     def set_rotation_tolerance(self, max_rad):
-        """Largest deviation (rad) a released vertebra may take from its
-        prescribed rotation (sm_solver_set_rotation_tolerance); 0 never
-        releases."""
+        """The posture bound of released vertebrae, rad
+        (sm_solver_set_rotation_tolerance; docs/model.md section 8): each
+        segment, the angle between a vertebra and the body below it, within
+        max_rad of its prescribed angle, each vertebra within max_rad *
+        11.2 / 7.2 of its prescribed rotation relative to the pelvis; 0
+        never releases."""
         self._call("sm_solver_set_rotation_tolerance", float_arg("max_rad", max_rad))
 
     def solve(self, loadcase):
@@ -936,7 +939,8 @@ class ResultHandle(_Handle):
         return m.value, f.value
 
     def posture_departure(self):
-        """(rad, body) of the largest departure from the prescribed rotation
+        """(rad, body) of the largest departure from the prescribed rotation,
+        relative to the pelvis, which keeps its own
         (sm_result_posture_departure); body None when none departs."""
         rad, body = ctypes.c_double(), ctypes.c_int()
         self._get("sm_result_posture_departure", ctypes.byref(rad), ctypes.byref(body))

@@ -163,8 +163,8 @@ class Result:
       ``converged`` (bool), ``iterations`` (int),
       ``max_residual_moment_Nm``, ``max_residual_force_N``, ``solve_time_s``;
     - ``posture_departure_deg`` and ``posture_departure_level`` (the largest
-      departure of a vertebra from its prescribed rotation, and where; 0 and
-      None when none departs), ``strength_demand_percent`` and
+      departure of a vertebra from its prescribed rotation, relative to the
+      pelvis, and where; 0 and None when none departs), ``strength_demand_percent`` and
       ``strength_demand_level`` (the largest share of a level's muscle
       capacity the task uses, and where; docs/model.md section 9), as the
       tool's JSON keys;
