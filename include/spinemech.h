@@ -1311,8 +1311,12 @@ typedef enum sm_failure_code {
                                          level reach their capacity and the
                                          spine would have to depart from the
                                          prescribed posture beyond the
-                                         rotation tolerance to carry the rest
-                                         (sm_solver_set_rotation_tolerance) */
+                                         posture bound to carry the rest (a
+                                         segment beyond the rotation
+                                         tolerance, or a vertebra beyond
+                                         11.2 / 7.2 of it relative to the
+                                         pelvis;
+                                         sm_solver_set_rotation_tolerance) */
     SM_FAILURE_NO_CONVERGENCE = 5,  /**< "no_convergence": SM_E_NOCONVERGE */
     SM_FAILURE_IO = 6,              /**< "io_error": SM_E_IO */
     SM_FAILURE_PARSE = 7,           /**< "parse_error": SM_E_PARSE */
@@ -1383,9 +1387,12 @@ SM_API sm_status sm_solver_failure_strength_demand(const sm_solver *solver,
  *  iteration found it, or, where the refusal came before releasing, the
  *  way the level's muscles pull: a level short of flexion turns into
  *  extension, < 0), and the bound it passes (the posture bound of
- *  sm_solver_set_rotation_tolerance(): the tolerance for a segment, 11.2 /
- *  7.2 of it relative to the pelvis). The refusal's reason names which:
- *  "turn T12 …" or "bend the T12-L1 segment …".
+ *  sm_solver_set_rotation_tolerance(): the tolerance for a segment, and
+ *  for a level refused before it was released, whose turn between held
+ *  neighbours bends its segments by as much; 11.2 / 7.2 of it for a
+ *  vertebra relative to the pelvis). The refusal's reason names which:
+ *  "turn T12 …" or "bend the T12-L1 segment …"; for a segment, @p body
+ *  is the released vertebra of the two that departs more.
  *  @param solver the solver sm_solve() failed on.
  *  @param departure receives the departure (rad); may be NULL.
  *  @param bound receives the bound (rad, > 0); may be NULL.

@@ -71,15 +71,15 @@ static const param_spec params[SM_PARAM_COUNT] = {
     [SM_PARAM_WARM_START] = {SOLVER(warm_start_max_angle_rad), "warm_start",
                              "warm-start max_angle", "rad", 0.0, 0.0,
                              SM_PI / 2.0, 0},
-    /* Tolerated deviation of a released vertebra (docs/model.md section 8)
-     * [L]: 7.2 deg, two between-subject standard deviations (the normal
-     * range) of the least variable lumbar segment's standing angle (L1-L2
-     * 1.2 +- 3.6 deg, n = 324, Sci Rep 2022, doi 10.1038/s41598-022-
-     * 21840-x, Table 2), and within one of every lumbar vertebra's
-     * orientation relative to the pelvis (L5-S1 21.6 +- 7.7 deg, the same
-     * table; L4-S1 34.2 +- 8.3 deg, Yukawa et al. 2019).  At most 11.2 deg,
-     * one standard deviation of the whole lordosis T12-S1 (49.8 +- 11.2
-     * deg standing, Yukawa et al. 2019). */
+    /* The posture bound of a release (docs/model.md section 8,
+     * kd_posture_excess) [L]: each segment within it, each vertebra within
+     * 11.2 / 7.2 of it relative to the pelvis.  7.2 deg, two between-
+     * subject standard deviations (the normal range) of the least variable
+     * lumbar segment's standing angle (L1-L2 1.2 +- 3.6 deg, n = 324, Sci
+     * Rep 2022, doi 10.1038/s41598-022-21840-x, Table 2); 11.2 deg relative
+     * to the pelvis, one standard deviation of the whole lordosis T12-S1
+     * (49.8 +- 11.2 deg standing, Yukawa et al. 2019).  At most 11.2 deg,
+     * whose relative bound is 17.4 deg, within two of the T12-S1 SDs. */
     [SM_PARAM_ROTATION_TOLERANCE] = {SOLVER(rotation_tolerance_rad),
                                      "rotation_tolerance", "rotation tolerance",
                                      "rad", 7.2 * DEG, 0.0, 11.2 * DEG, 0},

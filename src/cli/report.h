@@ -79,7 +79,10 @@ typedef struct analysis_failure {
     sm_body strength_body;         /* the level it is read at */
     int has_posture;               /* posture_bound: the departure it needed */
     double posture_departure_rad;  /* signed, flexion + */
-    double posture_bound_rad;      /* the rotation tolerance it passes */
+    double posture_bound_rad;      /* the bound it passes: the rotation
+                                    * tolerance for a segment or a turn
+                                    * before release, 11.2 / 7.2 of it
+                                    * relative to the pelvis */
 } analysis_failure;
 
 /* The failure of @p status with @p message; with @p solver (may be NULL:
