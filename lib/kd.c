@@ -493,6 +493,7 @@ typedef struct kd_run_state {
     int stepping;           /* a load step of kd_solve_by_load_steps: warm,
                              * and it may release */
     int abandoned;          /* warm, and it came to a release: redone cold */
+    double found_factor;    /* of the posture bound, kd_fe_half's check */
     int persistent;         /* a level has lacked moment long enough */
     double settle_mark;     /* force change at the last settling check */
 } kd_run_state;
@@ -821,8 +822,7 @@ static sm_status kd_fe_half(kd_engine *s, const resolved_task *t,
     if (st != SM_OK)
         return st;
     if (k->rel.mask
-        && kd_release_check(s, &k->rel, &sol->state, theta,
-                            KD_RELEASE_ABORT_FOUND)
+        && kd_release_check(s, &k->rel, &sol->state, theta, k->found_factor)
                != SM_OK)
         return SM_E_INFEASIBLE;
     *reaction = max_level_reaction(&sol->report, NULL);
@@ -1029,10 +1029,13 @@ static sm_status kd_finish(kd_engine *s, const resolved_task *t,
  * from the stored analysis as a load step (it may release). */
 enum { KD_START_COLD = 0, KD_START_WARM = 1, KD_START_STEP = 2 };
 
-/* The KD iteration from kd_start's point (kd_iteration, kd_finish). */
+/* The KD iteration from kd_start's point (kd_iteration, kd_finish);
+ * released vertebrae found found_factor times beyond the posture bound
+ * during the iteration end it (KD_RELEASE_ABORT_FOUND, or in a load step
+ * short of the full load KD_STEP_ABORT_FOUND). */
 static sm_status kd_run(kd_engine *s, const resolved_task *t,
                         const double theta[FRAME_NBODY], int warm,
-                        kd_solution *sol)
+                        double found_factor, kd_solution *sol)
 {
     kd_run_state k;
     memset(&k, 0, sizeof k);
@@ -1040,6 +1043,7 @@ static sm_status kd_run(kd_engine *s, const resolved_task *t,
     kd_start(s, theta, warm, sol, k.omega);
     k.warm = warm;
     k.stepping = warm == KD_START_STEP;
+    k.found_factor = found_factor;
     int stop = 0;
     for (int it = 1; it <= s->def->max_iter && !stop; it++) {
         sm_status st = kd_iteration(s, t, theta, it, &k, sol, &stop);
@@ -1081,7 +1085,9 @@ static const double kd_load_steps[] = {0.5, 0.75, 0.9, 1.0};
  * Before refusing, the task is solved again in load steps, each run
  * starting from the answer of the step before: an answer so found is an
  * equilibrium of the task within every bound, which disproves the
- * refusal.  Any failing step ends it. */
+ * refusal.  Any failing step ends it; one short of the full load fails
+ * already where its released vertebrae pass the posture bound itself
+ * (KD_STEP_ABORT_FOUND). */
 static sm_status kd_solve_by_load_steps(kd_engine *s, const resolved_task *t,
                                         kd_solution *sol)
 {
@@ -1089,8 +1095,11 @@ static sm_status kd_solve_by_load_steps(kd_engine *s, const resolved_task *t,
     size_t n = sizeof kd_load_steps / sizeof kd_load_steps[0];
     for (size_t k = 0; k < n; k++) {
         step.hand_load = kd_load_steps[k] * t->hand_load;
+        double found = kd_load_steps[k] < 1.0 ? KD_STEP_ABORT_FOUND
+                                              : KD_RELEASE_ABORT_FOUND;
         sm_status st = kd_run(s, &step, t->theta,
-                              k == 0 ? KD_START_COLD : KD_START_STEP, sol);
+                              k == 0 ? KD_START_COLD : KD_START_STEP, found,
+                              sol);
         if (st != SM_OK)
             return st;
         kd_store_start(s, t->theta, sol);
@@ -1130,12 +1139,12 @@ sm_status kd_solve(kd_engine *s, const resolved_task *t, kd_solution *sol)
     const double *theta = t->theta;
     int warm = warm_usable(s, theta);
     sm_status st = kd_run(s, t, theta, warm ? KD_START_WARM : KD_START_COLD,
-                          sol);
+                          KD_RELEASE_ABORT_FOUND, sol);
     /* A failed warm start gives the cold answer, as if none.  So does one
      * that released a vertebra: which vertebrae saturate first depends on
      * the path, and a different set is a different answer. */
     if (warm && (st != SM_OK || sol->released))
-        st = kd_run(s, t, theta, KD_START_COLD, sol);
+        st = kd_run(s, t, theta, KD_START_COLD, KD_RELEASE_ABORT_FOUND, sol);
     st = kd_retry_by_load_steps(s, t, st, sol);
     if (st == SM_OK && s->def->warm_start_max_angle_rad > 0.0)
         kd_store_start(s, theta, sol);

@@ -29,6 +29,15 @@
  * (kd_posture_excess) during the iteration end it: a freed rotation moves
  * toward its final value. */
 #define KD_RELEASE_ABORT_FOUND 1.5
+/* A load step short of the full load (kd.c, kd_solve_by_load_steps) is
+ * only the start of the next step: its released vertebrae found beyond
+ * the posture bound itself end it, and with it the steps (the first run's
+ * refusal stands).  Giving a step up gives no answer that is not one; in
+ * the 45 tasks of the 24,453-task grid that the steps answer, no step
+ * short of the full load came within half the bound (largest 0.49 of it)
+ * during its iteration, while 157 of the 555 that they fail to answer
+ * passed the bound in such a step (docs/performance.md, Refusals). */
+#define KD_STEP_ABORT_FOUND 1.0
 
 typedef struct kd_release {
     unsigned mask;         /* bit b: body b released */
