@@ -83,8 +83,8 @@ void failure_note_external(solver_failure *f, double external_nm)
 
 /* The refusal's strength demand: the refused level's required moment over
  * its capacity where its fascicles give that way (> 1, the largest), else
- * the largest demand of a level in the state the iteration ended in, the
- * lowest of equal ones: where no fascicle gives the way a level lacked,
+ * the largest demand of a level in the state the first KD run ended in
+ * (failure_note_levels), the lowest of equal ones: where no fascicle gives the way a level lacked,
  * the muscles that do carry the task (the thorax's global extensors, L5's
  * locals) say how far from their capacity it lies (docs/model.md 9). */
 static void refusal_strength_demand(solver_failure *f)

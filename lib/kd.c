@@ -418,14 +418,37 @@ static void kd_list_levels(kd_engine *s)
     }
 }
 
+/* How a run starts (kd_run, kd_start): from the passive spine, from the
+ * stored analysis (kd_solve's warm start: abandoned if it comes to a
+ * release), or as a load step of kd_solve_by_load_steps from the answer of
+ * the run before it (a step may release vertebrae).  A step reads that answer
+ * where the run left it (sol, the fascicles' forces, run_omega), not from
+ * the stored analysis: the steps leave the warm start of the user's
+ * sequence (sm_solver_set_warm_start) as it was. */
+enum { KD_START_COLD = 0, KD_START_WARM = 1, KD_START_STEP = 2 };
+
+/* The translational deformation of the analysis `from`, made at the rigid
+ * placement `rigid`, carried over to st's rigid placement (kd_start). */
+static void carry_deformation(frame_state *st, const frame_state *from,
+                              const frame_state *rigid)
+{
+    for (int b = 1; b < FRAME_NBODY; b++)
+        for (int c = 0; c < 2; c++)
+            st->q[b][c] += from->q[b][c] - rigid->q[b][c];
+}
+
 /* The starting point of a run: from a cold start every force at its
  * passive lower bound, the spine strain-free, every relaxation factor 1;
- * with warm, the stored analysis: its translational deformation carried
- * over to the new rigid placement, its forces clamped to the new bounds and
- * its final relaxation factors. */
-static void kd_start(kd_engine *s, const double theta[FRAME_NBODY], int warm,
+ * warm, the stored analysis, or as a load step, the answer the run before
+ * it left in sol, the fascicles' forces and run_omega: its translational
+ * deformation carried over to the new rigid placement, its forces clamped
+ * to the new bounds and its final relaxation factors. */
+static void kd_start(kd_engine *s, const double theta[FRAME_NBODY], int from,
                      kd_solution *sol, double omega[FRAME_NBODY])
 {
+    frame_state before; /* a step's start */
+    if (from == KD_START_STEP)
+        before = sol->state;
     memset(sol, 0, sizeof *sol);
     kd_list_levels(s);
     frame_forget_tangent(s->fw); /* an analysis is its own (chord steps) */
@@ -435,20 +458,22 @@ static void kd_start(kd_engine *s, const double theta[FRAME_NBODY], int warm,
         x->wrap_flips = x->wrap_held = 0;
     }
     frame_state_rigid(s->model, theta, &sol->state);
-    if (warm)
-        for (int b = 1; b < FRAME_NBODY; b++)
-            for (int c = 0; c < 2; c++)
-                sol->state.q[b][c] += s->warm_state.q[b][c]
-                                      - s->warm_rigid.q[b][c];
+    const frame_state rigid = sol->state; /* a step's: the same rotations */
+    if (from == KD_START_WARM)
+        carry_deformation(&sol->state, &s->warm_state, &s->warm_rigid);
+    else if (from == KD_START_STEP)
+        carry_deformation(&sol->state, &before, &rigid);
     kd_update_geometry(s, &sol->state);
     for (int i = 0; i < s->nmuscle; i++) {
         muscle_state *x = &s->ms[i];
-        x->force = warm ? fmin(fmax(x->warm_force, x->lower), x->upper)
-                        : x->lower;
+        double f = from == KD_START_STEP ? x->force : x->warm_force;
+        x->force = from == KD_START_COLD ? x->lower
+                                         : fmin(fmax(f, x->lower), x->upper);
         x->ls_free = 0; /* no load sharing in this run yet */
     }
+    const double *w = from == KD_START_STEP ? s->run_omega : s->warm_omega;
     for (int b = 0; b < FRAME_NBODY; b++) {
-        omega[b] = warm ? s->warm_omega[b] : 1.0;
+        omega[b] = from == KD_START_COLD ? 1.0 : w[b];
         s->share_dual[b] = NAN; /* the first sharing starts from the forces */
     }
 }
@@ -1024,25 +1049,20 @@ static sm_status kd_finish(kd_engine *s, const resolved_task *t,
     return kd_release_check(s, &k->rel, &sol->state, theta, 1.0);
 }
 
-/* How a run starts (kd_run): from the passive spine, from the stored
- * analysis (kd_solve's warm start: abandoned if it comes to a release), or
- * from the stored analysis as a load step (it may release). */
-enum { KD_START_COLD = 0, KD_START_WARM = 1, KD_START_STEP = 2 };
-
 /* The KD iteration from kd_start's point (kd_iteration, kd_finish);
  * released vertebrae found found_factor times beyond the posture bound
  * during the iteration end it (KD_RELEASE_ABORT_FOUND, or in a load step
  * short of the full load KD_STEP_ABORT_FOUND). */
 static sm_status kd_run(kd_engine *s, const resolved_task *t,
-                        const double theta[FRAME_NBODY], int warm,
+                        const double theta[FRAME_NBODY], int from,
                         double found_factor, kd_solution *sol)
 {
     kd_run_state k;
     memset(&k, 0, sizeof k);
     kd_accel_init(&k.accel);
-    kd_start(s, theta, warm, sol, k.omega);
-    k.warm = warm;
-    k.stepping = warm == KD_START_STEP;
+    kd_start(s, theta, from, sol, k.omega);
+    k.warm = from != KD_START_COLD;
+    k.stepping = from == KD_START_STEP;
     k.found_factor = found_factor;
     int stop = 0;
     for (int it = 1; it <= s->def->max_iter && !stop; it++) {
@@ -1102,14 +1122,15 @@ static sm_status kd_solve_by_load_steps(kd_engine *s, const resolved_task *t,
                               sol);
         if (st != SM_OK)
             return st;
-        kd_store_start(s, t->theta, sol);
     }
     return SM_OK;
 }
 
 /* A refusal of a task with a hand load is tried again in load steps
  * (kd_solve_by_load_steps); when they fail too, the first run's refusal
- * stands: its message and failure record.  A run without convergence is
+ * stands: its message, failure record and solution, and the warm start
+ * stored before the task, which the steps do not touch (kd_start), is the
+ * next task's as it was without them.  A run without convergence is
  * not: the iteration cap is the user's (sm_solver_set_tolerance), and
  * the steps' runs would take it several times over. */
 static sm_status kd_retry_by_load_steps(kd_engine *s, const resolved_task *t,
@@ -1124,7 +1145,6 @@ static sm_status kd_retry_by_load_steps(kd_engine *s, const resolved_task *t,
     solver_failure failure = *s->failure;
     kd_solution refused = *sol;
     sm_status st = kd_solve_by_load_steps(s, t, sol);
-    s->warm_valid = 0; /* the cache held the steps, not the user's start */
     if (st == SM_OK)
         return SM_OK;
     memcpy(s->msg, msg, sizeof msg);

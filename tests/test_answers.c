@@ -325,6 +325,66 @@ static void test_refusal_retried_in_load_steps(void)
     fixture_close(&f);
 }
 
+/* Solves @p f's load case at trunk flexion @p trunk_deg with @p load_n in
+ * the hands (hanging, or @p distance_m in front); returns the status. */
+static sm_status solve_task(fixture *f, double trunk_deg, double load_n,
+                            double distance_m, sm_result **r)
+{
+    CU_ASSERT_EQUAL(sm_loadcase_set_trunk_flexion(f->lc, trunk_deg * DEG),
+                    SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_hand_load(f->lc, load_n), SM_OK);
+    CU_ASSERT_EQUAL(sm_loadcase_set_hand_distance(f->lc, distance_m), SM_OK);
+    *r = NULL;
+    return sm_solve(f->solver, f->lc, r);
+}
+
+/* The load steps of a refusal leave the warm start alone: the next task
+ * starts from the solver's last converged analysis, the one before the
+ * refusal (spinemech.h, sm_solver_set_warm_start), as without the refusal
+ * in between.  With 5 deg warm starts (Python sweep's default), 30 deg
+ * with 100 N hanging, then 15 deg with 600 N at 500 mm (refused after its
+ * load steps), then 32 deg with 100 N: the last is the answer it has
+ * right after the first, bit for bit (it was started cold, 5 iterations
+ * instead of 4 and L5-S1 compression 1.3e-4 N off, when the steps left
+ * their own answers as the stored start and then dropped it). */
+static void test_refusal_keeps_the_warm_start(void)
+{
+    fixture f[2];
+    sm_result *last[2] = {NULL, NULL};
+    for (int k = 0; k < 2; k++) {
+        fixture_open(&f[k]);
+        CU_ASSERT_EQUAL(sm_solver_set_warm_start(f[k].solver, 5.0 * DEG),
+                        SM_OK);
+        sm_result *r = NULL;
+        CU_ASSERT_EQUAL(solve_task(&f[k], 30.0, 100.0, 0.0, &r), SM_OK);
+        sm_result_free(r);
+        if (k == 1) {
+            CU_ASSERT_EQUAL(solve_task(&f[k], 15.0, 600.0, 0.5, &r),
+                            SM_E_INFEASIBLE);
+            sm_result_free(r);
+        }
+        CU_ASSERT_EQUAL_FATAL(solve_task(&f[k], 32.0, 100.0, 0.0, &last[k]),
+                              SM_OK);
+    }
+    CU_ASSERT_EQUAL(sm_result_iterations(last[1]),
+                    sm_result_iterations(last[0]));
+    int same = 1;
+    for (int i = 0; i < sm_muscles_count(f[0].muscles); i++) {
+        sm_muscle_force m[2];
+        for (int k = 0; k < 2; k++)
+            CU_ASSERT_EQUAL(sm_result_muscle(last[k], i, &m[k]), SM_OK);
+        same &= m[0].force_n == m[1].force_n;
+    }
+    CU_ASSERT_TRUE(same);
+    sm_disc_load d[2];
+    for (int k = 0; k < 2; k++) {
+        CU_ASSERT_EQUAL(sm_result_disc(last[k], SM_LEVEL_L5_S1, &d[k]), SM_OK);
+        sm_result_free(last[k]);
+        fixture_close(&f[k]);
+    }
+    CU_ASSERT_EQUAL(d[1].compression_n, d[0].compression_n);
+}
+
 /* A refusal reports the task's moment in its prescribed posture, not that
  * of the configuration the iteration gave up in: without releases (strict
  * KD, which ends this one saturated at the iteration cap: no_convergence)
@@ -607,6 +667,7 @@ int main(void)
         {"posture bound is on segments", test_posture_bound_is_on_segments},
         {"refusal moment is the task's", test_refusal_moment_is_the_tasks},
         {"refusal retried in load steps", test_refusal_retried_in_load_steps},
+        {"refusal keeps the warm start", test_refusal_keeps_the_warm_start},
         {"every refusal has a finite demand",
          test_every_refusal_has_a_finite_demand},
         {"refusals of the grid corner", test_refusals_of_the_grid_corner},
