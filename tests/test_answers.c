@@ -385,6 +385,36 @@ static void test_refusal_keeps_the_warm_start(void)
     CU_ASSERT_EQUAL(d[1].compression_n, d[0].compression_n);
 }
 
+/* When the load steps fail too, the refusal is the first run's, message and
+ * record (docs/model.md 8): 15 deg with 600 N held 500 mm in front is
+ * refused at T12, 172 % of the thorax's extensors, the released thorax
+ * -27.8 deg from its prescribed rotation relative to the pelvis against
+ * 11.2 deg; the runs of the steps end elsewhere (the last of them at L1,
+ * 175 %, -21.7 deg), and nothing else asserts which refusal stands. */
+static void test_refusal_after_the_steps_is_the_first_runs(void)
+{
+    fixture f;
+    fixture_open(&f);
+    sm_result *r = NULL;
+    CU_ASSERT_EQUAL(solve_task(&f, 15.0, 600.0, 0.5, &r), SM_E_INFEASIBLE);
+    sm_result_free(r);
+    CU_ASSERT_EQUAL(sm_solver_failure_code(f.solver), SM_FAILURE_POSTURE_BOUND);
+    sm_body body = SM_BODY_S1, turned = SM_BODY_S1;
+    double demand = NAN, departure = NAN, bound = NAN;
+    CU_ASSERT_EQUAL(sm_solver_failure_level(f.solver, &body, &demand), SM_OK);
+    CU_ASSERT_EQUAL(body, SM_BODY_T12);
+    CU_ASSERT_DOUBLE_EQUAL(demand, 1.72, 0.005);
+    CU_ASSERT_EQUAL(
+        sm_solver_failure_posture(f.solver, &departure, &bound, &turned),
+        SM_OK);
+    CU_ASSERT_EQUAL(turned, SM_BODY_T12);
+    CU_ASSERT_DOUBLE_EQUAL(departure / DEG, -27.82, 0.05);
+    CU_ASSERT_DOUBLE_EQUAL(bound / DEG, 11.2, 1e-9);
+    CU_ASSERT_PTR_NOT_NULL(
+        strstr(sm_solver_errmsg(f.solver), "detail: T12: required moment"));
+    fixture_close(&f);
+}
+
 /* A refusal reports the task's moment in its prescribed posture, not that
  * of the configuration the iteration gave up in: without releases (strict
  * KD, which ends this one saturated at the iteration cap: no_convergence)
@@ -668,6 +698,8 @@ int main(void)
         {"refusal moment is the task's", test_refusal_moment_is_the_tasks},
         {"refusal retried in load steps", test_refusal_retried_in_load_steps},
         {"refusal keeps the warm start", test_refusal_keeps_the_warm_start},
+        {"refusal after the load steps is the first run's",
+         test_refusal_after_the_steps_is_the_first_runs},
         {"every refusal has a finite demand",
          test_every_refusal_has_a_finite_demand},
         {"refusals of the grid corner", test_refusals_of_the_grid_corner},
