@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "kd.h"
+#include "kd_release.h"
 #include "muscle.h"
 #include "solver.h"
 #include "wrap.h"
@@ -615,6 +616,50 @@ static void test_paper_reference_case(void)
     fixture_close(&f);
 }
 
+/* kd_posture_excess (docs/model.md section 8) on departures dev[b] of
+ * S1 (0), L5 ... T12: which rule a posture passes, at which body, signed,
+ * against which bound.  A segment is named by its upper vertebra and bent
+ * by its departure less the one below it; a vertebra relative to the
+ * pelvis is held to 11.2 / 7.2 of the tolerance. */
+static void test_posture_excess_names_segment_or_vertebra(void)
+{
+    const double tol = 7.2 * DEG;
+    kd_posture_worst w;
+    const double none[FRAME_NBODY] = {0.0};
+    CU_ASSERT_EQUAL(kd_posture_excess(none, tol, &w), 0.0);
+    CU_ASSERT_EQUAL(w.body, -1);
+    /* the upright answer of tests/test_answers.c: T12 8.68 deg relative to
+     * the pelvis, segments within 3.76 deg (L1-L2) */
+    const double upright[FRAME_NBODY] = {0.0,          2.354 * DEG, 0.0,
+                                         -0.114 * DEG, 1.972 * DEG, 5.737 * DEG,
+                                         8.682 * DEG};
+    double e = kd_posture_excess(upright, tol, &w);
+    CU_ASSERT_EQUAL(w.body, SM_BODY_T12);
+    CU_ASSERT_EQUAL(w.segment, 0);
+    CU_ASSERT_DOUBLE_EQUAL(w.departure, 8.682 * DEG, 1e-15);
+    CU_ASSERT_DOUBLE_EQUAL(w.bound, 11.2 * DEG, 1e-15);
+    CU_ASSERT_DOUBLE_EQUAL(e, 8.682 / 11.2, 1e-12);
+    /* L1 alone turned -10.83 deg: the L1-L2 segment bends -10.83 (and
+     * T12-L1 +10.83, no more), within 11.2 relative to the pelvis */
+    double l1[FRAME_NBODY] = {0.0};
+    l1[SM_BODY_L1] = -10.83 * DEG;
+    e = kd_posture_excess(l1, tol, &w);
+    CU_ASSERT_EQUAL(w.body, SM_BODY_L1);
+    CU_ASSERT_EQUAL(w.segment, 1);
+    CU_ASSERT_DOUBLE_EQUAL(w.departure, -10.83 * DEG, 1e-15);
+    CU_ASSERT_DOUBLE_EQUAL(w.bound, tol, 0.0);
+    CU_ASSERT_DOUBLE_EQUAL(e, 10.83 / 7.2, 1e-12);
+    /* L5 flexed 3 deg over a held L4: the L5-S1 segment, the lowest, bends
+     * +3 and L4-L5 -3; the first of equal ones is named */
+    double l5[FRAME_NBODY] = {0.0};
+    l5[SM_BODY_L5] = 3.0 * DEG;
+    e = kd_posture_excess(l5, tol, &w);
+    CU_ASSERT_EQUAL(w.body, SM_BODY_L5);
+    CU_ASSERT_EQUAL(w.segment, 1);
+    CU_ASSERT_TRUE(w.departure > 0.0);
+    CU_ASSERT_DOUBLE_EQUAL(e, 3.0 / 7.2, 1e-12);
+}
+
 static const cunit_test tests[] = {
     {"converges with small residuals", test_converges_with_small_residuals},
     {"load sharing KKT at every level", test_load_sharing_kkt},
@@ -636,6 +681,8 @@ static const cunit_test tests[] = {
      test_paper_reference_case},
     {"D4: an undone release that saturates again is released for good",
      test_undone_release_saturating_again},
+    {"posture bound: the segment or vertebra, signed, and its bound",
+     test_posture_excess_names_segment_or_vertebra},
 };
 
 /* Registered only in a build with the Ipopt backend. */
