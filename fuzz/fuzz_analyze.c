@@ -132,8 +132,10 @@ static void check_result(const sm_result *r, double rotation_tolerance,
     for (int b = 0; b < SM_BODY_COUNT; b++) {
         double dev = NAN;
         check(sm_result_rotation_deviation(r, (sm_body)b, &dev) == SM_OK);
-        check(isfinite(dev) && fabs(dev - below) <= rotation_tolerance
-              && fabs(dev) <= rotation_tolerance * 11.2 / 7.2);
+        check(isfinite(dev)
+              && fabs(dev - below) <= rotation_tolerance * (1.0 + 1e-12)
+              && fabs(dev)
+                     <= rotation_tolerance * (11.2 / 7.2) * (1.0 + 1e-12));
         below = dev;
     }
     for (int l = 0; l < SM_LEVEL_COUNT; l++) {

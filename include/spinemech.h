@@ -957,7 +957,9 @@ SM_API void sm_result_free(sm_result *result);
 SM_API sm_method sm_result_method(const sm_result *result);
 /** Cut level of a single-level result; SM_E_INVALID for a KD result. */
 SM_API sm_status sm_result_cut(const sm_result *result, sm_level *cut);
-/** Number of KD iterations taken. */
+/** Number of KD iterations taken: of the run that answered, which for a
+ *  task answered in load steps after a refusal (docs/model.md §8) is the
+ *  last step's. */
 SM_API int sm_result_iterations(const sm_result *result);
 /** 1 when the KD iteration met its tolerances. */
 SM_API int sm_result_converged(const sm_result *result);
@@ -1387,12 +1389,13 @@ SM_API sm_status sm_solver_failure_strength_demand(const sm_solver *solver,
  *  iteration found it, or, where the refusal came before releasing, the
  *  way the level's muscles pull: a level short of flexion turns into
  *  extension, < 0), and the bound it passes (the posture bound of
- *  sm_solver_set_rotation_tolerance(): the tolerance for a segment, and
+ *  sm_solver_set_rotation_tolerance(): the tolerance for a segment, also
  *  for a level refused before it was released, whose turn between held
- *  neighbours bends its segments by as much; 11.2 / 7.2 of it for a
- *  vertebra relative to the pelvis). The refusal's reason names which:
- *  "turn T12 …" or "bend the T12-L1 segment …"; for a segment, @p body
- *  is the released vertebra of the two that departs more.
+ *  neighbours would bend the segment below it, named, by as much; 11.2 /
+ *  7.2 of it for a vertebra relative to the pelvis). The refusal's reason
+ *  names which: "turn T12 …" or "bend the T12-L1 segment …"; for a
+ *  segment, @p body is the released vertebra of the two that departs
+ *  more (the level itself before releasing).
  *  @param solver the solver sm_solve() failed on.
  *  @param departure receives the departure (rad); may be NULL.
  *  @param bound receives the bound (rad, > 0); may be NULL.

@@ -33,7 +33,7 @@
  * the contact's push moves it off the boundary and its absence back, and
  * the plain iteration cycles between the two sets for ever (upright with
  * the load 550 mm in front: LGPT and ICPT, a period-2 cycle that ended
- * "does not settle" or beyond the rotation tolerance).  After KD_WRAP_FLIPS
+ * "does not settle" or beyond the posture bound).  After KD_WRAP_FLIPS
  * such flips the fascicle keeps only the contacts both sets share: the
  * path is then straight where it flickered, and kd_wrap_hold_check bounds
  * how far inside the critical lever arm it passes.  Keeping both sets'

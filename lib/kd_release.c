@@ -95,8 +95,10 @@ int kd_release_levels(kd_engine *s, kd_release *r,
                      deg(estimate), deg(s->def->rotation_tolerance_rad));
         shortfall_message(s, r, b, tail);
         /* it would turn the way its muscles pull: away from the moment it
-         * lacked (a level short of extension turns into flexion, +) */
-        failure_note_posture(s->failure, b, -1,
+         * lacked (a level short of extension turns into flexion, +), between
+         * held neighbours, bending the segment below it (and the one above)
+         * by as much: the segment's bound */
+        failure_note_posture(s->failure, b, b,
                              copysign(estimate, -(r->capacity[b] + r->lack[b])),
                              s->def->rotation_tolerance_rad);
         return 0;
@@ -174,7 +176,7 @@ double kd_posture_excess(const double dev[FRAME_NBODY], double tol,
         .body = -1, .segment = 0, .departure = 0.0, .bound = tol};
     for (int b = 1; b < FRAME_NBODY; b++) {
         double segment = dev[b] - dev[b - 1];
-        double span_bound = tol * KD_LORDOSIS_PER_SEGMENT;
+        double span_bound = tol * KD_PELVIS_BOUND_PER_TOLERANCE;
         if (fabs(segment) > excess * tol) {
             excess = fabs(segment) / tol;
             *worst = (kd_posture_worst){b, 1, segment, tol};

@@ -110,11 +110,11 @@ int kd_release_undo_passing(kd_release *r, frame_state *st,
  *   the rotation tolerance tol: two SDs of the least variable lumbar
  *   segment in standing, L1-L2's 3.6 deg;
  * - each vertebra relative to the pelvis, which is the lordosis from it to
- *   the sacrum, within tol * KD_LORDOSIS_PER_SEGMENT: one SD of the whole
+ *   the sacrum, within tol * KD_PELVIS_BOUND_PER_TOLERANCE: one SD of the whole
  *   lordosis T12-S1 in standing, 11.2 deg, with the default 7.2 deg.
  * Returns the largest departure over its bound (0 when nothing departs)
  * and describes that one in *worst. */
-#define KD_LORDOSIS_PER_SEGMENT (11.2 / 7.2)
+#define KD_PELVIS_BOUND_PER_TOLERANCE (11.2 / 7.2)
 typedef struct kd_posture_worst {
     int body;         /* the vertebra, the upper one of a segment */
     int segment;      /* 1: the segment below body; 0: body to the pelvis */
