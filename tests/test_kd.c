@@ -195,6 +195,16 @@ static void test_wrap_equal_force_both_sides(void)
     teardown(&f);
 }
 
+/* setup(), then the KD answer of its light bend as the pose the wrap
+ * tests place their paths in. */
+static void setup_solved_pose(fixture *f, frame_pose *pose)
+{
+    setup(f);
+    kd_solution sol;
+    CU_ASSERT_EQUAL_FATAL(solver_solve_kd(f->solver, f->lc, &sol), SM_OK);
+    frame_pose_of(&sol.state, pose);
+}
+
 /* wrap_violation, which bounds a held contact set (kd_update_geometry):
  * 0 for the set wrap_path finds; for a path held straight where it wraps,
  * the depth by which it passes inside the deepest wrap point, the same as
@@ -203,11 +213,8 @@ static void test_wrap_equal_force_both_sides(void)
 static void test_wrap_violation_of_held_sets(void)
 {
     fixture f;
-    setup(&f);
-    kd_solution sol;
-    CU_ASSERT_EQUAL_FATAL(solver_solve_kd(f.solver, f.lc, &sol), SM_OK);
     frame_pose pose;
-    frame_pose_of(&sol.state, &pose);
+    setup_solved_pose(&f, &pose);
     int wrapped = 0;
     for (int i = 0; i < f.muscles->n; i++) {
         const muscle_def *m = &f.muscles->m[i];
@@ -262,11 +269,8 @@ static void test_wrap_violation_of_held_sets(void)
 static void test_wrap_path_points_from_offsets(void)
 {
     fixture f;
-    setup(&f);
-    kd_solution sol;
-    CU_ASSERT_EQUAL_FATAL(solver_solve_kd(f.solver, f.lc, &sol), SM_OK);
     frame_pose pose;
-    frame_pose_of(&sol.state, &pose);
+    setup_solved_pose(&f, &pose);
     int wrapped = 0;
     for (int i = 0; i < f.muscles->n; i++) {
         const muscle_def *m = &f.muscles->m[i];

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "anderson.h"
+#include "fixture.h"
 #include "spinemech.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -57,14 +58,10 @@ static void test_anderson_converges_where_plain_cycles(void)
  * beyond_strength: "the lift cannot be held in this posture". */
 static void test_unsettled_release_is_no_convergence(void)
 {
-    sm_spine *sp = NULL;
-    sm_muscles *mu = NULL;
-    sm_solver *s = NULL;
-    sm_loadcase *lc = NULL;
-    CU_ASSERT_EQUAL_FATAL(sm_spine_create_default(&sp), SM_OK);
-    CU_ASSERT_EQUAL_FATAL(sm_muscles_create_default(&mu), SM_OK);
-    CU_ASSERT_EQUAL_FATAL(sm_solver_create(sp, mu, &s), SM_OK);
-    CU_ASSERT_EQUAL_FATAL(sm_loadcase_create(&lc), SM_OK);
+    fixture f;
+    fixture_open(&f);
+    sm_solver *s = f.solver;
+    sm_loadcase *lc = f.lc;
     CU_ASSERT_EQUAL(sm_loadcase_set_trunk_flexion(lc, 20.0 * DEG), SM_OK);
     CU_ASSERT_EQUAL(sm_loadcase_set_hand_load(lc, 0.0), SM_OK);
     CU_ASSERT_EQUAL(sm_loadcase_scale_gravity(lc, 0.3), SM_OK);
@@ -96,10 +93,7 @@ static void test_unsettled_release_is_no_convergence(void)
     sm_body body;
     CU_ASSERT_EQUAL(sm_solver_failure_level(s, &body, NULL), SM_E_INVALID);
 
-    sm_loadcase_free(lc);
-    sm_solver_free(s);
-    sm_muscles_free(mu);
-    sm_spine_free(sp);
+    fixture_close(&f);
 }
 
 static const cunit_test tests[] = {
