@@ -1136,8 +1136,6 @@ static sm_status kd_solve_by_load_steps(kd_engine *s, const resolved_task *t,
 static sm_status kd_retry_by_load_steps(kd_engine *s, const resolved_task *t,
                                         sm_status first, kd_solution *sol)
 {
-    if (first != SM_OK)
-        failure_note_levels(s->failure, s);
     if (first != SM_E_INFEASIBLE || !(t->hand_load > 0.0))
         return first;
     char msg[KD_MSG_LEN];
@@ -1165,6 +1163,8 @@ sm_status kd_solve(kd_engine *s, const resolved_task *t, kd_solution *sol)
      * the path, and a different set is a different answer. */
     if (warm && (st != SM_OK || sol->released))
         st = kd_run(s, t, theta, KD_START_COLD, KD_RELEASE_ABORT_FOUND, sol);
+    if (st != SM_OK) /* the refusal's demands: the first run's state */
+        failure_note_levels(s->failure, s);
     st = kd_retry_by_load_steps(s, t, st, sol);
     if (st == SM_OK && s->def->warm_start_max_angle_rad > 0.0)
         kd_store_start(s, theta, sol);
